@@ -90,3 +90,8 @@ test('resolved_rerun', python3, suite: ['core', 'fast'], depends: plugin_targets
          meson.project_source_root() / 'tests/matrix/matrix.ini',
          meson.project_build_root() / 'test-out' / 'resolved_rerun',
          '--set', 'dynamics.model=lie_galpha', '--set', 'body.constraint=coning'])
+
+# Every shipped configuration passes `samara check` (from the source root: mesh paths are relative).
+test('configs_check', python3, suite: ['core', 'fast'], depends: plugin_targets,
+  workdir: meson.project_source_root(), timeout: 120,
+  args: [files('check_configs.py'), samara_exe, meson.project_source_root() / 'configs'])

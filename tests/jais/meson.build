@@ -1,7 +1,7 @@
 # The code-to-code benchmark of the seed authors' group (Verstraete et al. 2023, shared/reference/
 # uvlm-code-to-code.md) through `samara run` and configs/validation/jais_*.ini, checked by
 # check_jais.py (stdlib python). Cases 1 and 2 to 1e-6; case 4 (the Caradonna-Tung rotor) in a
-# shortened form (docs/code-to-code.md gives the full run's command and figures).
+# shortened form and, for hover, the full three revolutions (docs/code-to-code.md).
 jais_checker = files('check_jais.py')
 jais_configs = meson.project_source_root() / 'configs' / 'validation'
 jais_out = meson.project_build_root() / 'test-out' / 'jais'
@@ -18,11 +18,19 @@ test('jais_case2_alpha0_motion_start', python3, suite: ['jais', 'validation'], t
   args: [jais_checker, 'case2_alpha0', samara_exe, jais_configs / 'jais_case2_alpha0.ini',
          jais_out / 'case2_alpha0_motion_start', '--set', 'initial.omega=0 0 0'])
 
-# Case 4: the first 40 steps (the full 565-step runs take tens of minutes: docs/code-to-code.md). Run
-# from the source root: the configs name their mesh file relative to it.
+# Case 4: the first 40 steps with direct summation. Run from the source root: the configs name their
+# mesh file relative to it.
 foreach case : ['case4_hover', 'case4_climb']
   test('jais_' + case + '_short', python3, suite: ['jais', 'validation'], timeout: 180,
     depends: plugin_targets, workdir: meson.project_source_root(),
     args: [jais_checker, case + '_short', samara_exe, jais_configs / 'jais_' + case + '.ini',
            jais_out / case])
 endforeach
+
+# Case 4 hover, all 565 steps (three revolutions) with the tree code for the wake's convection: the
+# third revolution's mean CT against Caradonna and Tung's measurement, 5 %. About 2 minutes on two
+# cores (docs/code-to-code.md), so it is the one slow test of the suite.
+test('jais_case4_hover_full', python3, suite: ['jais', 'validation', 'slow'], timeout: 900,
+  depends: plugin_targets, workdir: meson.project_source_root(), priority: 10,
+  args: [jais_checker, 'case4_hover', samara_exe, jais_configs / 'jais_case4_hover.ini',
+         jais_out / 'case4_hover_full', '--set', 'aero.uvlm.wake_evaluator=treecode'])
