@@ -76,12 +76,16 @@ def sanity(samara, config, work):
         check(grows and sink[-1] < 9.81 * t_end * 1.0001,
               "%s: sink positive, growing, below free fall (%.4f m/s at t = %.4f s, free fall %.4f)"
               % (name, sink[-1], t_end, 9.81 * t_end))
-        # Released at -50 rad/s, the blade at -0.5 deg pitch meets the air at a positive angle as soon
-        # as it sinks: the spin builds up over the first steps (measured -51.9 rad/s at step 8 on the
-        # reference mesh; the check asks only for growth in magnitude and no reversal).
-        spin8 = rows[8]["spin"]
-        check(spin8 < -50.0 and all(r["spin"] < 0.0 for r in rows),
-              "%s: spin builds up from -50 rad/s (%.3f rad/s at step 8) and keeps its sense" % (name, spin8))
+        # Released at -50 rad/s into still air, the spinning blade is braked at first (no inflow yet:
+        # its pressure torque opposes the rotation); once the seed sinks, the air meets the blade from
+        # below and the torque turns driving, so |spin| passes a minimum and builds up again (on the
+        # reference mesh: -47.6 rad/s at step 25, -48.3 at step 40, -59 at step 100, docs/results.md).
+        # The check asks for that turn within the 40 steps and no reversal.
+        spins = [-r["spin"] for r in rows]
+        low = min(range(len(spins)), key=lambda i: spins[i])
+        check(0 < low < steps and spins[-1] > spins[low] and all(v > 0.0 for v in spins),
+              "%s: spin braked, then building up (|spin| %.3f at step 0, minimum %.3f at step %d, %.3f "
+              "at step %d) and keeping its sense" % (name, spins[0], spins[low], low, spins[-1], steps))
 
 
 def cross(samara, config, work):
