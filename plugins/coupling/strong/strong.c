@@ -3,7 +3,7 @@
  *   1. aero convects the wake with the accepted flow and sheds the new row;
  *   2. dynamics predicts the state at t_{n+1} from the accepted loads;
  *   3. repeat: aero computes the loads at the trial state with the wake frozen; the loads are relaxed
- *      (none, constant or Aitken); dynamics solves the step with them; until the change in the loads
+ *      (none, constant, Aitken or interface quasi-Newton, relaxation.h); dynamics solves the step with them; until the change in the loads
  *      and in the state falls below the tolerance;
  *   4. aero computes the final loads at the converged state; both accept the step.
  * A samara is light against the air it moves: its aerodynamic added mass is of the order of its own
@@ -169,17 +169,36 @@ static int strong_step(void *vself, const samara_step_models *m, long step, doub
 	return SAMARA_OK;
 }
 
-/* Between steps the coupling keeps only its warning count; Aitken restarts every step. */
+/* Between steps the coupling keeps its warning count and, for iqn, the secant pairs (Aitken restarts
+ * every step): a restarted run goes on with the same pairs and repeats the uninterrupted one. */
 static int strong_save(void *vself, const samara_blob *out)
 {
 	strong *self = vself;
-	return out->write(out->ctx, &self->warnings, sizeof(self->warnings));
+	const relaxation *r = &self->relax;
+	int rc = out->write(out->ctx, &self->warnings, sizeof(self->warnings));
+	if (!rc)
+		rc = out->write(out->ctx, &r->n_cols, sizeof(r->n_cols));
+	if (!rc)
+		rc = out->write(out->ctx, r->v, sizeof(r->v));
+	if (!rc)
+		rc = out->write(out->ctx, r->wcol, sizeof(r->wcol));
+	return rc;
 }
 
 static int strong_restore(void *vself, const samara_blob *in)
 {
 	strong *self = vself;
-	return in->read(in->ctx, &self->warnings, sizeof(self->warnings));
+	relaxation *r = &self->relax;
+	int rc = in->read(in->ctx, &self->warnings, sizeof(self->warnings));
+	if (!rc)
+		rc = in->read(in->ctx, &r->n_cols, sizeof(r->n_cols));
+	if (!rc)
+		rc = in->read(in->ctx, r->v, sizeof(r->v));
+	if (!rc)
+		rc = in->read(in->ctx, r->wcol, sizeof(r->wcol));
+	if (!rc && (r->n_cols < 0 || r->n_cols > RELAX_COLS))
+		rc = SAMARA_ERR_INPUT;
+	return rc;
 }
 
 static const samara_coupling_ops strong_ops = {
@@ -194,10 +213,10 @@ static const samara_option strong_options[] = {
 	{"tolerance", SAMARA_OPT_REAL, "1e-9", 1e-15, 1.0, NULL, "1",
 	 "largest scaled change of loads and velocities between iterations at convergence", 0},
 	{"max_iterations", SAMARA_OPT_INT, "50", 1, 10000, NULL, "1", "iterations per step at most", 0},
-	{"relaxation", SAMARA_OPT_CHOICE, "aitken", SAMARA_UNBOUNDED, "none|constant|aitken", "",
+	{"relaxation", SAMARA_OPT_CHOICE, "aitken", SAMARA_UNBOUNDED, "none|constant|aitken|iqn", "",
 	 "relaxation of the loads between iterations", 0},
 	{"omega", SAMARA_OPT_REAL, "0.5", 1e-3, 1.0, NULL, "1",
-	 "relaxation factor (constant), or Aitken's first factor of each step", 0},
+	 "relaxation factor (constant), Aitken's first factor of each step, or iqn's first step", 0},
 	{"on_failure", SAMARA_OPT_CHOICE, "stop", SAMARA_UNBOUNDED, "stop|warn", "",
 	 "what a step that does not converge does: stop the run, or warn and go on", 0},
 	{0},
@@ -208,7 +227,7 @@ static const samara_plugin strong_plugin = {
 	.struct_size = sizeof(samara_plugin),
 	.kind = SAMARA_KIND_COUPLING,
 	.name = "strong",
-	.version = "1.0",
+	.version = "1.1",
 	.summary = "iterated aero-dynamics coupling per step with relaxation (Table 2)",
 	.options = strong_options,
 	.ops = &strong_ops,
