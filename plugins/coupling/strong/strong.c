@@ -3,8 +3,8 @@
  *   1. aero convects the wake with the accepted flow and sheds the new row;
  *   2. dynamics predicts the state at t_{n+1} from the accepted loads;
  *   3. repeat: aero computes the loads at the trial state with the wake frozen; the loads are relaxed
- *      (none, constant, Aitken or interface quasi-Newton, relaxation.h); dynamics solves the step with them; until the change in the loads
- *      and in the state falls below the tolerance;
+ *      (none, constant, Aitken or interface quasi-Newton, relaxation.h); dynamics solves the step
+ *      with them; until the change in the loads and in the state falls below the tolerance;
  *   4. aero computes the final loads at the converged state; both accept the step.
  * A samara is light against the air it moves: its aerodynamic added mass is of the order of its own
  * mass, and the unrelaxed iteration (like one loose pass) can diverge; Aitken's factor adapts to it.
