@@ -85,6 +85,15 @@ test('restart_coupled', python3, suite: ['core', 'restart'], depends: plugin_tar
          '--set', 'dynamics.model=lie_galpha', '--set', 'coupling.model=strong',
          '--set', 'output.writers=csv,summary,spanwise'])
 
+# The same with the quasi-Newton relaxation, whose secant pairs carry over from step to step.
+test('restart_coupled_iqn', python3, suite: ['core', 'restart'], depends: plugin_targets, timeout: 900,
+  args: [files('check_restart.py'), samara_exe,
+         meson.project_source_root() / 'tests/matrix/matrix.ini',
+         meson.project_build_root() / 'test-out' / 'restart_coupled_iqn',
+         '--set', 'simulation.steps=120', '--set', 'aero.model=uvlm',
+         '--set', 'dynamics.model=lie_galpha', '--set', 'coupling.model=strong',
+         '--set', 'coupling.strong.relaxation=iqn', '--set', 'output.writers=csv,summary,spanwise'])
+
 test('resolved_rerun', python3, suite: ['core', 'fast'], depends: plugin_targets,
   args: [files('check_resolved_rerun.py'), samara_exe,
          meson.project_source_root() / 'tests/matrix/matrix.ini',
