@@ -11,6 +11,9 @@
  *                                                    error and time against theta for every order
  *   bench_treecode core    [--reps R] [--segments N] [--squire] [--theta T] [--order P]
  *                                                    error and time against the core tolerance
+ *   bench_treecode single  [--reps R] [--squire] [--max N]
+ *                                                    the direct sum in single precision about the wake's
+ *                                                    first node against double: time, speed-up, errors
  *   bench_treecode run     [--theta T] [--order P] [--squire] [--core-tol C] [--steps S] [--iters I]
  *                                                    the evaluator cost of a whole run: wake sizes of an
  *                                                    S-step run, one convection evaluation (wake nodes)
@@ -32,6 +35,7 @@
 #endif
 
 #include "direct_fast.h"
+#include "direct_single.h"
 #include "treecode.h"
 #include "treecode/helix_wake.h"
 
@@ -336,6 +340,44 @@ static int bench_sizes(const opts *o)
 	return 0;
 }
 
+static int bench_single(const opts *o)
+{
+	static const size_t sizes[] = {1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000};
+	printf("# helical wake (cores %s), targets = wake nodes, cutoff kernel, %d thread(s), medians of %d\n",
+	       o->squire ? "10 % of the length grown by Squire's law" : "10 % of the length", threads(), o->reps);
+	printf("# segments targets | double wall_s cpu_s | single wall_s cpu_s | speedup wall cpu | max_rel rms_rel\n");
+	for (size_t i = 0; i < sizeof(sizes) / sizeof(sizes[0]) && sizes[i] <= o->max_n; i++) {
+		uvlm_segments s = {0};
+		double *nodes = NULL;
+		size_t nn = 0;
+		if (make_wake(sizes[i], o->squire, &s, &nodes, &nn))
+			return 1;
+		double *ref = malloc(3 * nn * sizeof(double)), *vel = malloc(3 * nn * sizeof(double));
+		int reps = sizes[i] > 50000 && o->reps > 3 ? 3 : o->reps;
+		timing td = time_direct(&s, UVLM_KERNEL_CUTOFF, nn, nodes, reps, ref, 1);
+		double tw[64], tc[64];
+		for (int r = 0; r < reps; r++) {
+			memset(vel, 0, 3 * nn * sizeof(double));
+			double w0 = now(), c0 = cpu_now();
+			if (uvlm_direct_induce_single(&s, UVLM_KERNEL_CUTOFF, nn, nodes, vel, nodes))
+				return 1;
+			tw[r] = now() - w0;
+			tc[r] = cpu_now() - c0;
+		}
+		timing ts = medians(tw, tc, reps);
+		double max_rel, rms_rel;
+		errors(nn, vel, ref, &max_rel, &rms_rel);
+		printf("%9zu %7zu | %.4e %.4e | %.4e %.4e | %6.2f %6.2f | %.3e %.3e\n", s.n, nn, td.wall, td.cpu, ts.wall,
+		       ts.cpu, td.wall / ts.wall, td.cpu / ts.cpu, max_rel, rms_rel);
+		fflush(stdout);
+		free(ref);
+		free(vel);
+		free(nodes);
+		uvlm_segments_free(&s);
+	}
+	return 0;
+}
+
 static int bench_theta(const opts *o)
 {
 	static const double thetas[] = {0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8};
@@ -523,6 +565,8 @@ int main(int argc, char **argv)
 		return bench_sizes(&o);
 	if (!strcmp(argv[1], "theta"))
 		return bench_theta(&o);
+	if (!strcmp(argv[1], "single"))
+		return bench_single(&o);
 	if (!strcmp(argv[1], "run"))
 		return bench_run(&o);
 	if (!strcmp(argv[1], "core"))

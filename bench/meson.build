@@ -9,6 +9,7 @@ else
 endif
 bench_treecode = executable('bench_treecode', 'bench_treecode.c',
   files('../plugins/aero/uvlm/biot_savart.c', '../plugins/aero/uvlm/direct_fast.c',
+    '../plugins/aero/uvlm/direct_single.c',
     '../plugins/aero/uvlm/treecode.c'),
   include_directories: [include_directories('../plugins/aero/uvlm'), samara_inc, tests_inc],
   c_args: bench_c_args,
@@ -19,4 +20,6 @@ benchmark('treecode_sizes', bench_treecode, args: ['sizes'], suite: ['treecode']
 benchmark('treecode_sizes_squire', bench_treecode, args: ['sizes', '--squire', '--reps', '3'], suite: ['treecode'],
   timeout: 1800, env: bench_env)
 benchmark('treecode_theta', bench_treecode, args: ['theta'], suite: ['treecode'], timeout: 1800, env: bench_env)
+benchmark('direct_single', bench_treecode, args: ['single', '--squire', '--reps', '3'], suite: ['treecode'],
+  timeout: 1800, env: bench_env)
 benchmark('treecode_run', bench_treecode, args: ['run'], suite: ['treecode'], timeout: 3600, env: bench_env)

@@ -11,7 +11,7 @@ else
   treecode_c_args += cc.get_supported_arguments(['-fopenmp-simd'])
 endif
 treecode_src = files('../../plugins/aero/uvlm/biot_savart.c', '../../plugins/aero/uvlm/direct_fast.c',
-  '../../plugins/aero/uvlm/treecode.c')
+  '../../plugins/aero/uvlm/direct_single.c', '../../plugins/aero/uvlm/treecode.c')
 treecode_incs = [include_directories('../../plugins/aero/uvlm'), samara_inc, tests_inc]
 
 treecode_tests = {
@@ -19,6 +19,7 @@ treecode_tests = {
   'treecode_expansion': 20,   # far-field orders 0-3: error falls as (b/R)^(p+1)
   'treecode_accuracy': 60,    # tree against direct: random clouds, helical wakes, theta sweep
   'treecode_degenerate': 20,  # empty sets, coincident segments, huge and NaN coordinates, parameters
+  'treecode_single': 30,      # the single-precision direct sum against the double one
 }
 foreach name, timeout : treecode_tests
   exe = executable('test_' + name, 'test_' + name.substring(9) + '.c', treecode_src,

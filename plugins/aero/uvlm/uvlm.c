@@ -15,6 +15,7 @@
 #include "samara/plugin.h"
 #include "samara/vec3.h"
 #include "suction.h"
+#include "direct_single.h"
 #include "treecode.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
@@ -43,9 +44,9 @@ static const samara_option uvlm_options_table[] = {
 	 "newest wake row, as a fraction of the way from the edge to where the edge's fluid went in one step", 0},
 	{"wake_convection", SAMARA_OPT_CHOICE, "free", SAMARA_UNBOUNDED, "free|freestream", "",
 	 "wake nodes move with the local flow (free) or with the wind only (a rigid, flat wake)", 0},
-	{"wake_evaluator", SAMARA_OPT_CHOICE, "direct", SAMARA_UNBOUNDED, "direct|treecode", "",
-	 "velocity at the wake nodes for convection: direct summation, or the Barnes-Hut tree code (treecode.h) "
-	 "over the wake and bound segments", 0},
+	{"wake_evaluator", SAMARA_OPT_CHOICE, "direct", SAMARA_UNBOUNDED, "direct|treecode|direct_single", "",
+	 "velocity at the wake nodes for convection: direct summation, the Barnes-Hut tree code (treecode.h) "
+	 "over the wake and bound segments, or direct summation in single precision (direct_single.h)", 0},
 	{"tree_theta", SAMARA_OPT_REAL, "0.5", 0.0, 0.99, NULL, "1",
 	 "tree code opening angle (0 sums everything directly)", 0},
 	{"tree_order", SAMARA_OPT_INT, "3", 0.0, 3.0, NULL, "1", "tree code expansion order", 0},
@@ -90,7 +91,9 @@ static void read_options(const samara_setup *setup, uvlm_options *o)
 	o->implicit_kutta = h->get_choice(h->ctx, sec, "kutta") == 0;
 	o->first_row = h->get_real(h->ctx, sec, "first_row");
 	o->convection = (enum uvlm_convection)h->get_choice(h->ctx, sec, "wake_convection");
-	o->treecode = h->get_choice(h->ctx, sec, "wake_evaluator") == 1;
+	int evaluator = h->get_choice(h->ctx, sec, "wake_evaluator");
+	o->treecode = evaluator == 1;
+	o->single_precision = evaluator == 2;
 	o->tree_theta = h->get_real(h->ctx, sec, "tree_theta");
 	o->tree_order = (int)h->get_int(h->ctx, sec, "tree_order");
 	o->wake_max_rows = (int)h->get_int(h->ctx, sec, "wake_max_rows");
@@ -667,6 +670,11 @@ static int uvlm_advance_wake(void *self, const samara_body_state *s_n, double dt
 			int rc = convect_tree(u, total, xyz, vel);
 			if (rc)
 				return rc;
+		} else if (u->opt.single_precision) {
+			/* about the body, so that the rounding to float keeps the wake's near geometry */
+			if (uvlm_direct_induce_single(&u->wake_segs, u->opt.kernel, total, xyz, vel, s_n->x) ||
+			    uvlm_direct_induce_single(&u->bound_segs, u->opt.kernel, total, xyz, vel, s_n->x))
+				return SAMARA_ERR_NOMEM;
 		} else {
 			uvlm_direct_induce(&u->wake_segs, u->opt.kernel, total, xyz, vel);
 			uvlm_direct_induce(&u->bound_segs, u->opt.kernel, total, xyz, vel);

@@ -35,6 +35,7 @@ typedef struct uvlm_options {
 	double first_row;
 	enum uvlm_convection convection;
 	int treecode;                  /* wake_evaluator = treecode */
+	int single_precision;          /* wake_evaluator = direct_single */
 	double tree_theta;
 	int tree_order;
 	int wake_max_rows;
