@@ -12,10 +12,10 @@
 
 #include "bound.h"
 #include "direct_fast.h"
+#include "direct_single.h"
 #include "samara/plugin.h"
 #include "samara/vec3.h"
 #include "suction.h"
-#include "direct_single.h"
 #include "treecode.h"
 
 #define DEG (3.14159265358979323846 / 180.0)
