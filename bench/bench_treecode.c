@@ -102,25 +102,6 @@ static int make_wake(size_t n, int squire, uvlm_segments *s, double **nodes, siz
 	return 0;
 }
 
-static void errors(size_t n, const double *v, const double *ref, double *max_rel, double *rms_rel)
-{
-	double num = 0.0, den = 0.0, mx = 0.0;
-	for (size_t t = 0; t < n; t++) {
-		double d2 = 0.0, r2 = 0.0;
-		for (int c = 0; c < 3; c++) {
-			double d = v[3 * t + c] - ref[3 * t + c];
-			d2 += d * d;
-			r2 += ref[3 * t + c] * ref[3 * t + c];
-		}
-		num += d2;
-		den += r2;
-		if (r2 > 0.0)
-			mx = fmax(mx, sqrt(d2 / r2));
-	}
-	*max_rel = mx;
-	*rms_rel = den > 0.0 ? sqrt(num / den) : 0.0;
-}
-
 /* Median wall and CPU seconds of repeated runs. */
 typedef struct timing {
 	double wall, cpu;
@@ -172,7 +153,7 @@ static int time_tree(const uvlm_segments *s, const uvlm_tree_params *par, size_t
 	out->eval = medians(ew, ec, reps);
 	out->total = medians(tw, tc, reps);
 	if (ref)
-		errors(nt, vel, ref, &out->max_rel, &out->rms_rel);
+		velocity_errors(nt, vel, ref, &out->max_rel, &out->rms_rel);
 	return 0;
 }
 
@@ -366,7 +347,7 @@ static int bench_single(const opts *o)
 		}
 		timing ts = medians(tw, tc, reps);
 		double max_rel, rms_rel;
-		errors(nn, vel, ref, &max_rel, &rms_rel);
+		velocity_errors(nn, vel, ref, &max_rel, &rms_rel);
 		printf("%9zu %7zu | %.4e %.4e | %.4e %.4e | %6.2f %6.2f | %.3e %.3e\n", s.n, nn, td.wall, td.cpu, ts.wall,
 		       ts.cpu, td.wall / ts.wall, td.cpu / ts.cpu, max_rel, rms_rel);
 		fflush(stdout);

@@ -152,4 +152,27 @@ static inline int random_segments(size_t n, double len, double rc_frac, uint64_t
 	return 0;
 }
 
+/*
+ * Relative errors of velocities v against ref at n targets: the worst target's |v - ref| / |ref|
+ * (targets with ref = 0 skipped) and the RMS form sqrt(sum |v - ref|^2 / sum |ref|^2).
+ */
+static inline void velocity_errors(size_t n, const double *v, const double *ref, double *max_rel, double *rms_rel)
+{
+	double num = 0.0, den = 0.0, mx = 0.0;
+	for (size_t t = 0; t < n; t++) {
+		double d2 = 0.0, r2 = 0.0;
+		for (int c = 0; c < 3; c++) {
+			double d = v[3 * t + c] - ref[3 * t + c];
+			d2 += d * d;
+			r2 += ref[3 * t + c] * ref[3 * t + c];
+		}
+		num += d2;
+		den += r2;
+		if (r2 > 0.0)
+			mx = fmax(mx, sqrt(d2 / r2));
+	}
+	*max_rel = mx;
+	*rms_rel = den > 0.0 ? sqrt(num / den) : 0.0;
+}
+
 #endif

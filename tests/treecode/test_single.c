@@ -24,25 +24,6 @@
 #include "direct_single.h"
 #include "treecode/helix_wake.h"
 
-static void rel_errors(size_t n, const double *v, const double *ref, double *max_rel, double *rms_rel)
-{
-	double num = 0.0, den = 0.0, mx = 0.0;
-	for (size_t t = 0; t < n; t++) {
-		double d2 = 0.0, r2 = 0.0;
-		for (int c = 0; c < 3; c++) {
-			double d = v[3 * t + c] - ref[3 * t + c];
-			d2 += d * d;
-			r2 += ref[3 * t + c] * ref[3 * t + c];
-		}
-		num += d2;
-		den += r2;
-		if (r2 > 0.0)
-			mx = fmax(mx, sqrt(d2 / r2));
-	}
-	*max_rel = mx;
-	*rms_rel = den > 0.0 ? sqrt(num / den) : 0.0;
-}
-
 /* Single against double on segments s at targets xyz (n); returns 0 when both sums are finite. */
 static int compare(const char *what, const uvlm_segments *s, enum uvlm_kernel kernel, size_t n, const double *xyz,
 		   const double origin[3], double *max_rel, double *rms_rel)
@@ -53,7 +34,7 @@ static int compare(const char *what, const uvlm_segments *s, enum uvlm_kernel ke
 	int finite = 1;
 	for (size_t q = 0; q < 3 * n; q++)
 		finite &= isfinite(vel[q]);
-	rel_errors(n, vel, ref, max_rel, rms_rel);
+	velocity_errors(n, vel, ref, max_rel, rms_rel);
 	printf("%s: max relative error %.3e, rms %.3e\n", what, *max_rel, *rms_rel);
 	free(ref);
 	free(vel);

@@ -3,26 +3,9 @@
 
 #include <math.h>
 
+#include "vector_attrs.h"
+
 #define INV_4PI 0.079577471545947667884
-
-/*
- * One copy of each loop per instruction set, chosen at load time: the baseline x86-64 vector unit holds
- * two doubles, AVX2 four and AVX-512 eight, and a build cannot assume the machine it will run on.
- */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__has_attribute)
-#if __has_attribute(target_clones)
-#define UVLM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
-#endif
-#ifndef UVLM_CLONES
-#define UVLM_CLONES
-#endif
-
-#if defined(__GNUC__)
-#define UVLM_INLINE static inline __attribute__((always_inline))
-#else
-#define UVLM_INLINE static inline
-#endif
 
 /*
  * (1 - exp(-x)) / x for x >= 0 without a library call, so that the Lamb-Oseen loop vectorises: below

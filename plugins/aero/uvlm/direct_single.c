@@ -5,23 +5,9 @@
 #include <stdlib.h>
 
 #include "direct_fast.h"
+#include "vector_attrs.h"
 
 #define INV_4PI 0.079577471545947667884
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__has_attribute)
-#if __has_attribute(target_clones)
-#define UVLM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
-#endif
-#ifndef UVLM_CLONES
-#define UVLM_CLONES
-#endif
-
-#if defined(__GNUC__)
-#define UVLM_INLINE static inline __attribute__((always_inline))
-#else
-#define UVLM_INLINE static inline
-#endif
 
 /* The segments in float, about the origin, with their per-segment constants computed in double. */
 typedef struct single_segments {

@@ -10,6 +10,7 @@
 
 #include "direct_fast.h"
 #include "samara/plugin.h"
+#include "vector_attrs.h"
 
 #define INV_4PI 0.079577471545947667884
 
@@ -21,20 +22,6 @@
 /* Coefficients stored per cell, by order (layout in cell_coefficients). */
 #define NCOEF 90
 static const int ncoef_of_order[UVLM_TREE_MAX_ORDER + 1] = {3, 15, 42, 90};
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__has_attribute)
-#if __has_attribute(target_clones)
-#define UVLM_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#endif
-#endif
-#ifndef UVLM_CLONES
-#define UVLM_CLONES
-#endif
-#if defined(__GNUC__)
-#define UVLM_INLINE static inline __attribute__((always_inline))
-#else
-#define UVLM_INLINE static inline
-#endif
 
 /* Raw (not detraced) moments about a centre: r0[l], r1[l][b], r2[l][sym2], r3[l][sym3]. */
 typedef struct raw_moments {
