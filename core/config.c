@@ -1,4 +1,5 @@
 /* The run configuration: INI reading with exact line numbers, overrides, validation (config.h). */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include "config.h"
 
 #include <ctype.h>
@@ -774,6 +775,30 @@ int samara_config_is_set(const samara_config *c, const char *sec, const char *ke
 	if (v)
 		return v->from != NULL;
 	return find_entry(c, sec, key) != NULL;
+}
+
+int samara_config_resolve_path(samara_config *c, const char *sec, const char *key)
+{
+	value *v = (value *)find_value(c, sec, key);
+	if (!v || !v->from || !v->text || v->text[0] == '/' || v->text[0] == '\0' ||
+	    !strcmp(v->from->source, "--set"))
+		return 0;
+	const char *slash = strrchr(v->from->source, '/');
+	size_t dir_len = slash ? (size_t)(slash - v->from->source) + 1 : 0;
+	size_t n = dir_len + strlen(v->text) + 1;
+	char *joined = malloc(n);
+	if (!joined)
+		return -1;
+	memcpy(joined, v->from->source, dir_len);
+	memcpy(joined + dir_len, v->text, strlen(v->text) + 1);
+	char *absolute = realpath(joined, NULL);
+	if (absolute) {
+		free(joined);
+		joined = absolute;
+	}
+	free(v->text);
+	v->text = joined;
+	return 0;
 }
 
 int samara_config_declares(const samara_config *c, const char *sec, const char *key)

@@ -67,6 +67,16 @@ int samara_config_is_set(const samara_config *c, const char *section, const char
 /* "file:line" where the key was written (or the section header, or the file); for messages. */
 const char *samara_config_where(const samara_config *c, const char *section, const char *key,
 				char *buf, size_t n);
+/*
+ * A relative file path written in the configuration file names a file beside that file: rewrites the
+ * validated string value of key to the configuration file's directory joined with it, made absolute
+ * when the file exists (so that resolved.ini names it from anywhere), and a run started from any
+ * directory opens the same file. A value given by --set, a default and an absolute path stay as they
+ * are (a --set is typed at the shell, relative to its working directory). Returns 0, or -1 when out
+ * of memory.
+ */
+int samara_config_resolve_path(samara_config *c, const char *section, const char *key);
+
 /* Whether a key of a validated section exists in its table. */
 int samara_config_declares(const samara_config *c, const char *section, const char *key);
 

@@ -267,6 +267,8 @@ int samara_run_open(const samara_run_request *req, samara_run **out, samara_diag
 	snprintf(shape_section, sizeof(shape_section), "geometry.%s", shape_names[shape]);
 	if (shape_table(shape))
 		samara_config_validate(r->config, shape_section, shape_table(shape), d);
+	if (!strcmp(shape_names[shape], "file") && samara_config_resolve_path(r->config, shape_section, "path"))
+		samara_diag_error(d, "out of memory");
 
 	static const char *const roles[] = {"aero", "dynamics", "coupling", "output", "geometry"};
 	const char *known[16];

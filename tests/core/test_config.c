@@ -2,9 +2,12 @@
  * Configuration errors, each with its exact "file:line: [section] message" (core/config.c). The
  * expected strings are the specification of what a user reads.
  */
+#define _XOPEN_SOURCE 700 /* realpath */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <limits.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "check.h"
@@ -188,6 +191,52 @@ static void test_long_line_and_missing_file(void)
 	samara_diag_free(&d2);
 }
 
+/* A relative path written in a file names a file beside it; one given by --set stays as typed. */
+static void test_relative_paths(void)
+{
+	static const samara_option paths[] = {
+		{"path", SAMARA_OPT_STRING, NULL, SAMARA_UNBOUNDED, NULL, "", "a file", 0},
+		{"other", SAMARA_OPT_STRING, "x.mesh", SAMARA_UNBOUNDED, NULL, "", "a default", 0},
+		{0},
+	};
+	char sub[600], mesh[700], want[PATH_MAX];
+	snprintf(sub, sizeof(sub), "%s/case", dir);
+	CHECK(mkdir(sub, 0700) == 0, "made the case directory");
+	snprintf(mesh, sizeof(mesh), "%s/seed.mesh", sub);
+	FILE *f = fopen(mesh, "w");
+	fclose(f);
+	CHECK(realpath(mesh, want) != NULL, "the mesh file exists");
+
+	samara_diag d = {0};
+	samara_config *c = NULL;
+	samara_config_load(write_ini("case/case.ini", "[g]\npath = seed.mesh\n"), &c, &d);
+	samara_config_validate(c, "g", paths, &d);
+	CHECK(samara_config_resolve_path(c, "g", "path") == 0 && samara_config_resolve_path(c, "g", "other") == 0,
+	      "resolved");
+	CHECK(!strcmp(samara_config_string(c, "g", "path"), want), "a file's relative path is opened beside it");
+	CHECK(!strcmp(samara_config_string(c, "g", "other"), "x.mesh"), "a default stays as it is");
+	samara_config_free(c);
+
+	samara_config_load(write_ini("case/case.ini", "[g]\npath = seed.mesh\n"), &c, &d);
+	samara_config_set(c, "g.path=typed/seed.mesh", 1, &d);
+	samara_config_validate(c, "g", paths, &d);
+	samara_config_resolve_path(c, "g", "path");
+	CHECK(!strcmp(samara_config_string(c, "g", "path"), "typed/seed.mesh"),
+	      "a --set path is the shell's, relative to the working directory");
+	samara_config_free(c);
+
+	samara_config_load(write_ini("case/case.ini", "[g]\npath = missing.mesh\n"), &c, &d);
+	samara_config_validate(c, "g", paths, &d);
+	samara_config_resolve_path(c, "g", "path");
+	char joined[700];
+	snprintf(joined, sizeof(joined), "%s/missing.mesh", sub);
+	CHECK(!strcmp(samara_config_string(c, "g", "path"), joined),
+	      "a missing file keeps the joined path, for the error that names it");
+	samara_config_free(c);
+	CHECK(d.n_errors == 0, "no errors");
+	samara_diag_free(&d);
+}
+
 int main(void)
 {
 	if (!mkdtemp(dir))
@@ -196,5 +245,6 @@ int main(void)
 	test_ranges_and_required();
 	test_values_and_overrides();
 	test_long_line_and_missing_file();
+	test_relative_paths();
 	return check_failures();
 }
