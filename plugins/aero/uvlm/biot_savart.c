@@ -4,8 +4,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-#define INV_4PI 0.079577471545947667884
-
 /*
  * The kernel on plain scalars. Inline with a constant kernel argument so that each batched loop below
  * is specialised; free of early returns (degenerate cases select 0 at the end) so that the loop over
@@ -55,7 +53,7 @@ static inline void kernel_eval(enum uvlm_kernel kernel, double ax, double ay, do
 		}
 		g = k * s * il2;
 	}
-	g = ok ? g * gamma * INV_4PI : 0.0;
+	g = ok ? g * gamma * UVLM_INV_4PI : 0.0;
 	*vx += g * cx;
 	*vy += g * cy;
 	*vz += g * cz;

@@ -24,6 +24,9 @@
 /* Lamb-Oseen parameter: the root of exp(x) = 1 + 2 x, so the swirl peaks at the core radius. */
 #define UVLM_LAMB_OSEEN_ALPHA 1.25643
 
+/* 1 / (4 pi), the Biot-Savart law's factor, for every evaluator. */
+#define UVLM_INV_4PI 0.079577471545947667884
+
 /* Relative singularity tolerance (a fraction of the segment length). */
 #define UVLM_BS_EPS 1e-10
 

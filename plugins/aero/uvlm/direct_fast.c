@@ -5,8 +5,6 @@
 
 #include "vector_attrs.h"
 
-#define INV_4PI 0.079577471545947667884
-
 /*
  * (1 - exp(-x)) / x for x >= 0 without a library call, so that the Lamb-Oseen loop vectorises: below
  * x = 0.5 the Taylor series of the quotient (degree 15: truncation below 1e-19); above, exp(-x) as
@@ -58,7 +56,7 @@ UVLM_INLINE void segment_on_targets(const enum uvlm_kernel K, double ax, double 
 		return;
 	double tol = UVLM_BS_EPS * sqrt(l2);
 	double tol2l2 = tol * tol * l2; /* h^2 <= tol^2 as |r1 x r2|^2 <= tol^2 |r0|^2 */
-	double w = gamma * INV_4PI;
+	double w = gamma * UVLM_INV_4PI;
 	double rc2 = rc * rc, rcl = rc2 * l2;
 	int regular = rc2 > 0.0;
 	double lo_scale = regular ? UVLM_LAMB_OSEEN_ALPHA / rcl : 0.0;

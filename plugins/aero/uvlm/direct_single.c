@@ -7,8 +7,6 @@
 #include "direct_fast.h"
 #include "vector_attrs.h"
 
-#define INV_4PI 0.079577471545947667884
-
 /* The segments in float, about the origin, with their per-segment constants computed in double. */
 typedef struct single_segments {
 	size_t n;
@@ -56,7 +54,7 @@ static int single_convert(const uvlm_segments *s, enum uvlm_kernel kernel, const
 		f->bx[k] = (float)(s->bx[k] - o[0]);
 		f->by[k] = (float)(s->by[k] - o[1]);
 		f->bz[k] = (float)(s->bz[k] - o[2]);
-		f->w[k] = (float)(s->gamma[k] * INV_4PI);
+		f->w[k] = (float)(s->gamma[k] * UVLM_INV_4PI);
 		f->rcl[k] = (float)(kernel == UVLM_KERNEL_VATISTAS ? rcl * rcl : rcl);
 		/* a zero-length segment induces nothing: an infinite tolerance masks it at every target */
 		f->tol[k] = l2 > 0.0 ? (float)tol : INFINITY;

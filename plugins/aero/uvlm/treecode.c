@@ -12,8 +12,6 @@
 #include "samara/plugin.h"
 #include "vector_attrs.h"
 
-#define INV_4PI 0.079577471545947667884
-
 /* Morton keys: 21 bits per axis, so a cell at level MAX_LEVEL cannot be split any further. */
 #define MAX_LEVEL 21
 /* Deepest traversal stack: at most 7 pending siblings per level plus the root. */
@@ -246,7 +244,6 @@ static const int sym3[3][3][3] = {{{0, 1, 2}, {1, 3, 4}, {2, 4, 5}},
 static const double mult2[6] = {1, 2, 2, 1, 2, 1};
 static const double mult3[10] = {1, 3, 3, 3, 6, 3, 1, 3, 3, 1};
 
-
 /*
  * Adds the moments of segment k of s about c. With y the midpoint's offset and d = B - A, the means
  * along the segment are <y_b> = y_b, <y_b y_e> = y_b y_e + d_b d_e / 12 and
@@ -265,7 +262,7 @@ static void segment_moments(const uvlm_segments *s, size_t k, const double c[3],
 				g3[sym3[b][e][f]] = y[b] * y[e] * y[f] +
 						    (y[b] * d[e] * d[f] + y[e] * d[b] * d[f] + y[f] * d[b] * d[e]) * (1.0 / 12.0);
 		}
-	double w = s->gamma[k] * INV_4PI;
+	double w = s->gamma[k] * UVLM_INV_4PI;
 	for (int l = 0; l < 3; l++) {
 		double wd = w * d[l];
 		m->r0[l] += wd;
