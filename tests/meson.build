@@ -1,6 +1,8 @@
 # Test suites, one folder per area; each folder's meson.build owns its tests. C tests include
 # tests/check.h; tests that run the samara executable use samara_exe (core/cli).
 tests_inc = include_directories('.')
+# The stub samara_host through which tests drive a plugin's ops (test_host.h).
+test_host_src = files('test_host.c')
 python3 = find_program('python3')
 
 foreach area : ['core', 'geometry', 'uvlm', 'treecode', 'lie_galpha', 'ida', 'coupling', 'output', 'jais', 'docs', 'sdk', 'matrix']

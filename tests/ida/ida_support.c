@@ -2,183 +2,11 @@
 #include "ida_support.h"
 
 #include <dlfcn.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #define IDA_TEST_PI 3.14159265358979323846
-
-/* ---- stub host ---- */
-
-static void stub_log(void *ctx, enum samara_log_level level, const char *fmt, ...)
-{
-	ida_test_host *h = ctx;
-	if (level >= SAMARA_LOG_WARNING)
-		h->warnings++;
-	if (h->quiet)
-		return;
-	va_list ap;
-	va_start(ap, fmt);
-	printf("[log %d] ", (int)level);
-	vprintf(fmt, ap);
-	printf("\n");
-	va_end(ap);
-}
-
-static void stub_error(void *ctx, const char *fmt, ...)
-{
-	ida_test_host *h = ctx;
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(h->last_error, sizeof(h->last_error), fmt, ap);
-	va_end(ap);
-	h->errors++;
-	printf("[error] %s\n", h->last_error);
-}
-
-/* The INI text of an option: an override, else the table's default; NULL for an unknown key. */
-static const char *lookup(ida_test_host *h, const char *key, const samara_option **opt)
-{
-	*opt = NULL;
-	for (const samara_option *o = h->options; o && o->key; o++)
-		if (strcmp(o->key, key) == 0)
-			*opt = o;
-	if (!*opt) {
-		printf("[stub host] undeclared key '%s'\n", key);
-		h->bad_keys++;
-		return NULL;
-	}
-	for (int i = h->n_overrides - 1; i >= 0; i--)
-		if (strcmp(h->keys[i], key) == 0)
-			return h->values[i];
-	return (*opt)->default_value;
-}
-
-static double stub_real(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	const samara_option *o;
-	const char *v = lookup(ctx, key, &o);
-	return v ? strtod(v, NULL) : 0.0;
-}
-
-static long stub_int(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	const samara_option *o;
-	const char *v = lookup(ctx, key, &o);
-	return v ? (long)strtod(v, NULL) : 0;
-}
-
-static int stub_bool(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	const samara_option *o;
-	const char *v = lookup(ctx, key, &o);
-	return v && (strcmp(v, "true") == 0 || strcmp(v, "yes") == 0 || strcmp(v, "on") == 0 ||
-		     strcmp(v, "1") == 0);
-}
-
-/* Index of the value among the '|'-separated choices. */
-static int stub_choice(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	ida_test_host *h = ctx;
-	const samara_option *o;
-	const char *v = lookup(h, key, &o);
-	if (!v || !o->choices)
-		return 0;
-	size_t n = strlen(v);
-	int index = 0;
-	for (const char *c = o->choices; *c; index++) {
-		const char *bar = strchr(c, '|');
-		size_t len = bar ? (size_t)(bar - c) : strlen(c);
-		if (len == n && strncmp(c, v, n) == 0)
-			return index;
-		if (!bar)
-			break;
-		c = bar + 1;
-	}
-	printf("[stub host] '%s' is not a choice of '%s'\n", v, key);
-	h->bad_keys++;
-	return 0;
-}
-
-static const char *stub_string(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	const samara_option *o;
-	return lookup(ctx, key, &o);
-}
-
-static int stub_reals(void *ctx, const char *section, const char *key, double *out, int n)
-{
-	(void)section;
-	const samara_option *o;
-	const char *v = lookup(ctx, key, &o);
-	int k = 0;
-	while (v && *v && k < n) {
-		char *end;
-		double d = strtod(v, &end);
-		if (end == v)
-			break;
-		out[k++] = d;
-		v = end + strspn(end, " ,\t");
-	}
-	return k;
-}
-
-static void stub_vec3(void *ctx, const char *section, const char *key, double out[3])
-{
-	out[0] = out[1] = out[2] = 0.0;
-	stub_reals(ctx, section, key, out, 3);
-}
-
-static int stub_is_set(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	ida_test_host *h = ctx;
-	for (int i = 0; i < h->n_overrides; i++)
-		if (strcmp(h->keys[i], key) == 0)
-			return 1;
-	return 0;
-}
-
-void ida_test_host_init(ida_test_host *h, const samara_option *options)
-{
-	memset(h, 0, sizeof(*h));
-	h->options = options;
-	h->host.version = SAMARA_HOST_VERSION;
-	h->host.size = sizeof(samara_host);
-	h->host.ctx = h;
-	h->host.log = stub_log;
-	h->host.error = stub_error;
-	h->host.get_real = stub_real;
-	h->host.get_int = stub_int;
-	h->host.get_bool = stub_bool;
-	h->host.get_choice = stub_choice;
-	h->host.get_string = stub_string;
-	h->host.get_vec3 = stub_vec3;
-	h->host.get_reals = stub_reals;
-	h->host.is_set = stub_is_set;
-}
-
-void ida_test_host_set(ida_test_host *h, const char *key, const char *value)
-{
-	for (int i = 0; i < h->n_overrides; i++)
-		if (strcmp(h->keys[i], key) == 0) {
-			h->values[i] = value;
-			return;
-		}
-	if (h->n_overrides == IDA_TEST_MAX_OVERRIDES) {
-		printf("[stub host] too many overrides\n");
-		exit(1);
-	}
-	h->keys[h->n_overrides] = key;
-	h->values[h->n_overrides] = value;
-	h->n_overrides++;
-}
 
 const samara_plugin *ida_test_load(const char *path)
 {
@@ -205,7 +33,7 @@ static int section_next;
 
 static void case_link(ida_test_case *c, const samara_plugin *plugin)
 {
-	ida_test_host_init(&c->host, plugin->options);
+	test_host_init(&c->host, plugin->options);
 	char *sec = section_buffer[section_next++ % 4];
 	snprintf(sec, 64, "dynamics.%s", plugin->name);
 	memset(&c->setup, 0, sizeof(c->setup));

@@ -1,6 +1,5 @@
 /*
- * ida_support.h: what the ida tests share: a stub host whose getters return a plugin's option
- * defaults (or a test's overrides) and keep the last error, the built plugin loaded with dlopen,
+ * ida_support.h: what the ida tests share (beside the stub host of test_host.h): the built plugin loaded with dlopen,
  * hand-made setups for the rigid-body benchmarks D1-D3 (shared/reference/validation-cases.md), a
  * driver that runs a dynamics plugin's ops, and independent reference integrators (classical RK4 on
  * equations written separately from the DAE the plugin solves).
@@ -9,27 +8,7 @@
 #define IDA_SUPPORT_H
 
 #include "samara/plugin.h"
-
-#define IDA_TEST_MAX_OVERRIDES 8
-
-typedef struct ida_test_host {
-	samara_host host;
-	const samara_option *options;  /* the plugin's table: the getters' defaults */
-	const char *keys[IDA_TEST_MAX_OVERRIDES];
-	const char *values[IDA_TEST_MAX_OVERRIDES];
-	int n_overrides;
-	char last_error[1024];
-	int errors;        /* host->error calls */
-	int bad_keys;      /* getter calls for keys the table does not declare */
-	int warnings;      /* log calls at SAMARA_LOG_WARNING or above */
-	int quiet;         /* 1: do not print log lines */
-} ida_test_host;
-
-/* A stub host serving the given option table. */
-void ida_test_host_init(ida_test_host *h, const samara_option *options);
-
-/* Override one option with INI text; key and value are borrowed for the host's life. */
-void ida_test_host_set(ida_test_host *h, const char *key, const char *value);
+#include "test_host.h"
 
 /* dlopen a dynamics plugin and check its descriptor (ABI, struct size, kind); exits the test with
  * a message when that fails. The handle stays open for the process's life. */
@@ -42,7 +21,7 @@ typedef struct ida_test_case {
 	samara_constraint constraint;
 	samara_body_state initial;
 	samara_setup setup;
-	ida_test_host host;
+	test_host host;
 } ida_test_case;
 
 /* The benchmarks: D1 heavy top, D2 Dzhanibekov (J = diag(1, 2, 3)), D3 fixed coning at 10 deg.

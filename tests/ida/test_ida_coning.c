@@ -63,8 +63,8 @@ int main(int argc, char **argv)
 	const samara_plugin *ida = ida_test_load(argv[1]);
 	ida_test_case c;
 	ida_test_case_coning(&c, ida);
-	ida_test_host_set(&c.host, "rtol", "1e-8");
-	ida_test_host_set(&c.host, "atol", "1e-10");
+	test_host_set(&c.host, "rtol", "1e-8");
+	test_host_set(&c.host, "atol", "1e-10");
 	const double T = 2.0, dt = 1e-3;
 
 	double R1[9], w1[3], l1, p1, R2[9], w2[3], l2, p2;

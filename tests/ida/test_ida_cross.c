@@ -28,9 +28,9 @@ static int run(const samara_plugin *p, case_fn make, double dt, double T, samara
 	make(&c, p);
 	c.host.quiet = 1;
 	if (strcmp(p->name, "ida") == 0) {
-		ida_test_host_set(&c.host, "rtol", "1e-10");
-		ida_test_host_set(&c.host, "atol", "1e-12");
-		ida_test_host_set(&c.host, "max_steps", "5000");
+		test_host_set(&c.host, "rtol", "1e-10");
+		test_host_set(&c.host, "atol", "1e-12");
+		test_host_set(&c.host, "max_steps", "5000");
 	}
 	return ida_test_run(p, &c, dt, lround(T / dt), NULL, NULL, NULL, NULL, s);
 }

@@ -88,8 +88,8 @@ int main(int argc, char **argv)
 	const samara_plugin *ida = ida_test_load(argv[1]);
 	ida_test_case c;
 	ida_test_case_dzhanibekov(&c, ida);
-	ida_test_host_set(&c.host, "rtol", "1e-9");
-	ida_test_host_set(&c.host, "atol", "1e-11");
+	test_host_set(&c.host, "rtol", "1e-9");
+	test_host_set(&c.host, "atol", "1e-11");
 	const double T = 45.0, dt = 0.01;
 
 	/* the closed form */

@@ -70,10 +70,10 @@ static result run(const samara_plugin *ida, const char *rtol, const char *atol, 
 	result res;
 	memset(&res, 0, sizeof(res));
 	ida_test_case_heavy_top(&c, ida);
-	ida_test_host_set(&c.host, "rtol", rtol);
-	ida_test_host_set(&c.host, "atol", atol);
-	ida_test_host_set(&c.host, "jacobian", jac);
-	ida_test_host_set(&c.host, "max_steps", "100000");
+	test_host_set(&c.host, "rtol", rtol);
+	test_host_set(&c.host, "atol", atol);
+	test_host_set(&c.host, "jacobian", jac);
+	test_host_set(&c.host, "max_steps", "100000");
 	res.w.c = &c;
 	samara_body_state s;
 	clock_t t0 = clock();

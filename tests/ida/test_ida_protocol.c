@@ -79,8 +79,8 @@ static void load_interpolation(const samara_plugin *ida)
 	for (int k = 0; k < 9; k++)
 		c.mass.inertia[k] = (k % 4 == 0) ? 0.5 : 0.0;
 	samara_vec3_set(0.0, 0.0, 0.0, c.initial.omega);
-	ida_test_host_set(&c.host, "rtol", "1e-10");
-	ida_test_host_set(&c.host, "atol", "1e-12");
+	test_host_set(&c.host, "rtol", "1e-10");
+	test_host_set(&c.host, "atol", "1e-12");
 	ramp r = {3.0, 0.7};
 	samara_body_state s;
 	const double dt = 0.05, T = 1.0;
@@ -179,7 +179,7 @@ static void ida_failure(const samara_plugin *ida)
 {
 	ida_test_case c;
 	ida_test_case_heavy_top(&c, ida);
-	ida_test_host_set(&c.host, "max_steps", "3");
+	test_host_set(&c.host, "max_steps", "3");
 	c.host.quiet = 1;
 	int rc = ida_test_run(ida, &c, 1e-2, 10, NULL, NULL, NULL, NULL, NULL);
 	printf("message: %s\n", c.host.last_error);
@@ -196,11 +196,11 @@ static int options_run(const samara_plugin *ida, const char *key, const char *va
 	ida_test_case c;
 	ida_test_case_dzhanibekov(&c, ida);
 	c.host.quiet = 1;
-	ida_test_host_set(&c.host, "rtol", "1e-8");
-	ida_test_host_set(&c.host, "atol", "1e-10");
-	ida_test_host_set(&c.host, "max_steps", budget);
+	test_host_set(&c.host, "rtol", "1e-8");
+	test_host_set(&c.host, "atol", "1e-10");
+	test_host_set(&c.host, "max_steps", budget);
 	if (key)
-		ida_test_host_set(&c.host, key, value);
+		test_host_set(&c.host, key, value);
 	int rc = ida_test_run(ida, &c, 0.1, 1, NULL, NULL, NULL, NULL, NULL);
 	printf("%s = %s, max_steps = %s: rc %d %s\n", key ? key : "defaults", key ? value : "", budget, rc,
 	       rc ? c.host.last_error : "");

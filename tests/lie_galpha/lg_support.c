@@ -2,7 +2,6 @@
 #include "lg_support.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,155 +11,11 @@
 #include "galpha_start.h"
 #include "galpha_step.h"
 
-/* ---- stub host ------------------------------------------------------------------------------ */
+/* ---- host --------------------------------------------------------------------------------- */
 
-static const char *option_text(lg_host *h, const char *key)
+void lg_host_init(test_host *h)
 {
-	for (int i = 0; i < h->n_overrides; i++)
-		if (!strcmp(h->keys[i], key))
-			return h->values[i];
-	for (const samara_option *o = h->options; o && o->key; o++)
-		if (!strcmp(o->key, key))
-			return o->default_value;
-	fprintf(stderr, "stub host: undeclared key %s\n", key);
-	return NULL;
-}
-
-static const samara_option *option_of(lg_host *h, const char *key)
-{
-	for (const samara_option *o = h->options; o && o->key; o++)
-		if (!strcmp(o->key, key))
-			return o;
-	return NULL;
-}
-
-static void stub_log(void *ctx, enum samara_log_level level, const char *fmt, ...)
-{
-	(void)ctx;
-	va_list ap;
-	va_start(ap, fmt);
-	printf("[log %d] ", (int)level);
-	vprintf(fmt, ap);
-	printf("\n");
-	va_end(ap);
-}
-
-static void stub_error(void *ctx, const char *fmt, ...)
-{
-	lg_host *h = ctx;
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(h->last_error, sizeof(h->last_error), fmt, ap);
-	va_end(ap);
-	h->errors++;
-	printf("[error] %s\n", h->last_error);
-}
-
-static double stub_real(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	const char *t = option_text(ctx, key);
-	return t ? strtod(t, NULL) : 0.0;
-}
-
-static long stub_int(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	const char *t = option_text(ctx, key);
-	return t ? strtol(t, NULL, 10) : 0;
-}
-
-static int stub_choice(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	const char *t = option_text(ctx, key);
-	const samara_option *o = option_of(ctx, key);
-	if (!t || !o || !o->choices)
-		return 0;
-	size_t n = strlen(t);
-	int index = 0;
-	for (const char *p = o->choices; *p; index++) {
-		const char *bar = strchr(p, '|');
-		size_t len = bar ? (size_t)(bar - p) : strlen(p);
-		if (len == n && !strncmp(p, t, n))
-			return index;
-		if (!bar)
-			break;
-		p = bar + 1;
-	}
-	fprintf(stderr, "stub host: %s is not a choice of %s\n", t, key);
-	return 0;
-}
-
-static int stub_bool(void *ctx, const char *section, const char *key)
-{
-	return stub_int(ctx, section, key) != 0;
-}
-
-static const char *stub_string(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	return option_text(ctx, key);
-}
-
-static void stub_vec3(void *ctx, const char *section, const char *key, double out[3])
-{
-	(void)ctx;
-	(void)section;
-	(void)key;
-	out[0] = out[1] = out[2] = 0.0;
-}
-
-static int stub_reals(void *ctx, const char *section, const char *key, double *out, int n)
-{
-	(void)ctx;
-	(void)section;
-	(void)key;
-	(void)out;
-	(void)n;
-	return 0;
-}
-
-static int stub_is_set(void *ctx, const char *section, const char *key)
-{
-	lg_host *h = ctx;
-	(void)section;
-	for (int i = 0; i < h->n_overrides; i++)
-		if (!strcmp(h->keys[i], key))
-			return 1;
-	return 0;
-}
-
-void lg_host_init(lg_host *h)
-{
-	memset(h, 0, sizeof(*h));
-	h->host.version = SAMARA_HOST_VERSION;
-	h->host.size = sizeof(samara_host);
-	h->host.ctx = h;
-	h->host.log = stub_log;
-	h->host.error = stub_error;
-	h->host.get_real = stub_real;
-	h->host.get_int = stub_int;
-	h->host.get_bool = stub_bool;
-	h->host.get_choice = stub_choice;
-	h->host.get_string = stub_string;
-	h->host.get_vec3 = stub_vec3;
-	h->host.get_reals = stub_reals;
-	h->host.is_set = stub_is_set;
-	h->options = samara_plugin_descriptor()->options;
-}
-
-void lg_host_set(lg_host *h, const char *key, const char *value)
-{
-	for (int i = 0; i < h->n_overrides; i++)
-		if (!strcmp(h->keys[i], key)) {
-			h->values[i] = value;
-			return;
-		}
-	if (h->n_overrides < LG_MAX_OVERRIDES) {
-		h->keys[h->n_overrides] = key;
-		h->values[h->n_overrides++] = value;
-	}
+	test_host_init(h, samara_plugin_descriptor()->options);
 }
 
 /* ---- cases ---------------------------------------------------------------------------------- */

@@ -1,6 +1,6 @@
 /*
- * lg_support.h: what the lie_galpha tests share: a stub host whose getters return the plugin's
- * option defaults (or a test's overrides), a hand-made setup, a driver that runs the plugin's ops
+ * lg_support.h: what the lie_galpha tests share: the stub host of test_host.h serving the plugin's
+ * options, a hand-made setup, a driver that runs the plugin's ops
  * with zero aerodynamic loads, an independent RK4 reference for the heavy top, the complete elliptic
  * integral by the arithmetic-geometric mean, and a least-squares slope.
  */
@@ -8,22 +8,11 @@
 #define LG_SUPPORT_H
 
 #include "samara/plugin.h"
+#include "test_host.h"
 
-#define LG_MAX_OVERRIDES 8
-
-typedef struct lg_host {
-	samara_host host;
-	const samara_option *options;       /* the plugin's table: the getters' defaults */
-	const char *keys[LG_MAX_OVERRIDES]; /* overrides, as INI text */
-	const char *values[LG_MAX_OVERRIDES];
-	int n_overrides;
-	char last_error[512];
-	int errors;
-} lg_host;
 
 /* A stub host reading the lie_galpha option table. */
-void lg_host_init(lg_host *h);
-void lg_host_set(lg_host *h, const char *key, const char *value);
+void lg_host_init(test_host *h);
 
 /* Everything a setup points to, in one place. */
 typedef struct lg_case {
@@ -32,7 +21,7 @@ typedef struct lg_case {
 	samara_constraint constraint;
 	samara_body_state initial;
 	samara_setup setup;
-	lg_host host;
+	test_host host;
 } lg_case;
 
 /* Fill the setup's pointers (after the fields above are set); section "dynamics.lie_galpha". */

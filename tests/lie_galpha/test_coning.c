@@ -70,7 +70,7 @@ int main(void)
 			lg_case c;
 			watch w;
 			lg_case_coning(&c);
-			lg_host_set(&c.host, "formulation", form);
+			test_host_set(&c.host, "formulation", form);
 			memset(&w, 0, sizeof(w));
 			w.c = &c;
 			int rc = lg_run(&c, hs[k], lround(T / hs[k]), observe, &w, &fin[k]);

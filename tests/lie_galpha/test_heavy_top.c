@@ -94,7 +94,7 @@ int main(void)
 			for (int k = 0; k < 3; k++) {
 				samara_body_state s;
 				lg_case_heavy_top(&c);
-				lg_host_set(&c.host, "formulation", f ? "stabilized_index2" : "index3");
+				test_host_set(&c.host, "formulation", f ? "stabilized_index2" : "index3");
 				lg_run(&c, hs[k], lround(0.02 / hs[k]), NULL, NULL, &s);
 				el[f][k] = dist3(s.lambda, le, 3);
 				printf("%s t = 0.02 s, h = %.1e: multiplier error %.4e N\n", f ? "stabilized_index2" : "index3",

@@ -126,7 +126,7 @@ static void check_newton_failure(void)
 	samara_loads loads;
 	memset(&loads, 0, sizeof(loads));
 	lg_case_heavy_top(&c);
-	lg_host_set(&c.host, "newton_max_iterations", "1");
+	test_host_set(&c.host, "newton_max_iterations", "1");
 	lg_case_link(&c, 2e-3, 10);
 	samara_body_state s = c.initial, trial;
 	lg_ops()->create(&c.setup, &self);
@@ -220,18 +220,18 @@ static void check_tangent_and_formulations(void)
 	lg_heavy_top_reference(&c, 1.0, 1e-5, Rr, wr, xr, lr);
 	lg_run(&c, 1e-3, 1000, NULL, NULL, &a);
 	lg_case_heavy_top(&c);
-	lg_host_set(&c.host, "tangent", "finite_difference");
+	test_host_set(&c.host, "tangent", "finite_difference");
 	CHECK(lg_run(&c, 1e-3, 1000, NULL, NULL, &fd) == SAMARA_OK, "finite-difference tangent run");
 	CHECK_NEAR(state_distance(&a, &fd), 0.0, 1e-8, "finite-difference tangent: same solution");
 	lg_case_heavy_top(&c);
-	lg_host_set(&c.host, "formulation", "stabilized_index2");
-	lg_host_set(&c.host, "rho_inf", "1");
+	test_host_set(&c.host, "formulation", "stabilized_index2");
+	test_host_set(&c.host, "rho_inf", "1");
 	CHECK(lg_run(&c, 1e-3, 1000, NULL, NULL, &ggl) == SAMARA_OK, "GGL at rho_inf = 1 runs");
 	/* ... and the index-3 form at rho_inf = 1 diverges (numerics-notes.md): the run must stop with
 	 * an error rather than return a wrong state (measured: Newton fails at t = 0.332 s, h = 2e-3). */
 	samara_body_state bad;
 	lg_case_heavy_top(&c);
-	lg_host_set(&c.host, "rho_inf", "1");
+	test_host_set(&c.host, "rho_inf", "1");
 	CHECK(lg_run(&c, 2e-3, 500, NULL, NULL, &bad) == SAMARA_ERR_RUNTIME && strstr(c.host.last_error, "Newton"),
 	      "index-3 at rho_inf = 1 stops with a Newton error");
 	double e_a = lg_rotation_distance(Rr, a.R), e_g = lg_rotation_distance(Rr, ggl.R);

@@ -2,7 +2,7 @@
 # records through a stub host (stub_host.c), files read back in C or with python3's standard library.
 python3 = find_program('python3', required: false)
 python_arg = python3.found() ? python3.full_path() : ''
-output_stub = files('stub_host.c')
+output_stub = [files('stub_host.c'), test_host_src]
 out_inc = [samara_inc, tests_inc]
 
 test_summary = executable('test_summary', ['test_summary.c', output_stub, summary_sources],

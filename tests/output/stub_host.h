@@ -1,8 +1,7 @@
 /*
- * stub_host.h: a samara_host for driving an output writer's ops directly in a test. The getters
- * return the value set with stub_host_set, else the default of the writer's own option table;
- * errors and log lines are printed and counted. Also a memory blob for save/restore and a builder
- * of synthetic body states from the samara angles.
+ * stub_host.h: what the writer tests share beside the stub host of test_host.h: a writer's setup, a
+ * memory blob for save/restore, a builder of synthetic body states from the samara angles, and small
+ * file helpers.
  */
 #ifndef SAMARA_TEST_STUB_HOST_H
 #define SAMARA_TEST_STUB_HOST_H
@@ -10,26 +9,10 @@
 #include <stddef.h>
 
 #include "samara/plugin.h"
-
-#define STUB_MAX_SET 32
-
-typedef struct stub_host {
-	samara_host host;
-	const samara_option *options;
-	const char *keys[STUB_MAX_SET], *values[STUB_MAX_SET];
-	int n_set;
-	int errors, warnings;
-	char last_error[1024];
-} stub_host;
-
-/* A host whose getters read `options` (a NULL-key terminated table, borrowed). */
-void stub_host_init(stub_host *h, const samara_option *options);
-
-/* Override one key (strings borrowed; they must outlive the host). */
-void stub_host_set(stub_host *h, const char *key, const char *value);
+#include "test_host.h"
 
 /* A setup for a writer: dt, steps, output_dir; the other pointers are NULL. */
-samara_setup stub_setup(const stub_host *h, const char *section, double dt, long steps, const char *dir);
+samara_setup stub_setup(const test_host *h, const char *section, double dt, long steps, const char *dir);
 
 typedef struct stub_blob {
 	samara_blob blob;

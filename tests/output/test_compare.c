@@ -25,9 +25,9 @@ static int summarise(const char *dir, double sink, double spin, double pitch_deg
 {
 	const samara_plugin *pl = samara_plugin_descriptor();
 	const samara_output_ops *ops = pl->ops;
-	stub_host h;
-	stub_host_init(&h, pl->options);
-	stub_host_set(&h, "print", "false");
+	test_host h;
+	test_host_init(&h, pl->options);
+	test_host_set(&h, "print", "false");
 	samara_setup setup = stub_setup(&h, "output.summary", DT, STEPS, dir);
 	samara_run_info info = {.output_dir = dir, .plugins = {"uvlm@1.0", "lie_galpha@1.0", "strong@1.0", NULL},
 				.n_lambda = 0, .dt = DT, .steps = STEPS};

@@ -47,10 +47,10 @@ int main(int argc, char **argv)
 	/* The writer draws the same figures at close, here into a directory of its own. */
 	const samara_plugin *pl = samara_plugin_descriptor();
 	const samara_output_ops *ops = pl->ops;
-	stub_host h;
-	stub_host_init(&h, pl->options);
-	stub_host_set(&h, "dir", "figures");
-	stub_host_set(&h, "required", "true");
+	test_host h;
+	test_host_init(&h, pl->options);
+	test_host_set(&h, "dir", "figures");
+	test_host_set(&h, "required", "true");
 	samara_setup setup = stub_setup(&h, "output.plots", 1e-3, 399, dir);
 	void *self = NULL;
 	samara_run_info info = {.output_dir = dir};

@@ -46,12 +46,12 @@ static int drive(const char *dir, const char *every, const char *list, long from
 {
 	const samara_plugin *pl = samara_plugin_descriptor();
 	const samara_output_ops *ops = pl->ops;
-	stub_host h;
-	stub_host_init(&h, pl->options);
+	test_host h;
+	test_host_init(&h, pl->options);
 	if (every)
-		stub_host_set(&h, "every", every);
+		test_host_set(&h, "every", every);
 	if (list)
-		stub_host_set(&h, "steps", list);
+		test_host_set(&h, "steps", list);
 	samara_setup setup = stub_setup(&h, "output.spanwise", DT, STEPS, dir);
 	samara_run_info info = {.output_dir = dir};
 	void *self = NULL;
@@ -154,9 +154,9 @@ int main(int argc, char **argv)
 	/* Bad list: reported at create. */
 	{
 		const samara_plugin *pl = samara_plugin_descriptor();
-		stub_host h;
-		stub_host_init(&h, pl->options);
-		stub_host_set(&h, "steps", "5,x1");
+		test_host h;
+		test_host_init(&h, pl->options);
+		test_host_set(&h, "steps", "5,x1");
 		samara_setup setup = stub_setup(&h, "output.spanwise", DT, STEPS, dir);
 		void *self = NULL;
 		int rc = ((const samara_output_ops *)pl->ops)->create(&setup, &self);
@@ -202,8 +202,8 @@ int main(int argc, char **argv)
 	{
 		const samara_plugin *pl = samara_plugin_descriptor();
 		const samara_output_ops *ops = pl->ops;
-		stub_host h;
-		stub_host_init(&h, pl->options);
+		test_host h;
+		test_host_init(&h, pl->options);
 		samara_setup setup = stub_setup(&h, "output.spanwise", DT, STEPS, "/nonexistent/samara-out");
 		void *self = NULL;
 		samara_run_info info = {0};

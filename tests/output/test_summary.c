@@ -52,10 +52,10 @@ static int run(const char *dir, double tau, int print, long stride, char **json)
 {
 	const samara_plugin *pl = samara_plugin_descriptor();
 	const samara_output_ops *ops = pl->ops;
-	stub_host h;
-	stub_host_init(&h, pl->options);
+	test_host h;
+	test_host_init(&h, pl->options);
 	if (!print)
-		stub_host_set(&h, "print", "false");
+		test_host_set(&h, "print", "false");
 	samara_setup setup = stub_setup(&h, "output.summary", DT, STEPS, dir);
 	void *self = NULL;
 	int rc = ops->create(&setup, &self);
@@ -178,9 +178,9 @@ int main(int argc, char **argv)
 	{
 		const samara_plugin *pl = samara_plugin_descriptor();
 		const samara_output_ops *ops = pl->ops;
-		stub_host h;
-		stub_host_init(&h, pl->options);
-		stub_host_set(&h, "print", "false");
+		test_host h;
+		test_host_init(&h, pl->options);
+		test_host_set(&h, "print", "false");
 		samara_setup setup = stub_setup(&h, "output.summary", DT, STEPS, "/nonexistent/samara-out");
 		void *self = NULL;
 		samara_run_info info = {0};

@@ -87,9 +87,9 @@ static int drive(const char *dir, const char *format, long from, long to, stub_b
 {
 	const samara_plugin *pl = samara_plugin_descriptor();
 	const samara_output_ops *ops = pl->ops;
-	stub_host h;
-	stub_host_init(&h, pl->options);
-	stub_host_set(&h, "format", format);
+	test_host h;
+	test_host_init(&h, pl->options);
+	test_host_set(&h, "format", format);
 	samara_setup setup = stub_setup(&h, "output.vtk", DT, STEPS, dir);
 	samara_run_info info = {.output_dir = dir};
 	void *self = NULL;
@@ -160,8 +160,8 @@ int main(int argc, char **argv)
 	/* A view whose cell names a node that does not exist is bad input, reported, not a crash. */
 	const samara_plugin *pl = samara_plugin_descriptor();
 	const samara_output_ops *ops = pl->ops;
-	stub_host h;
-	stub_host_init(&h, pl->options);
+	test_host h;
+	test_host_init(&h, pl->options);
 	samara_setup setup = stub_setup(&h, "output.vtk", DT, STEPS, dir);
 	void *self = NULL;
 	lattice l;
@@ -180,7 +180,7 @@ int main(int argc, char **argv)
 	ops->destroy(self);
 
 	/* An output directory that does not exist: an IO error naming the path. */
-	stub_host_init(&h, pl->options);
+	test_host_init(&h, pl->options);
 	setup = stub_setup(&h, "output.vtk", DT, STEPS, "/nonexistent/samara-out");
 	synthetic_lattice(3, &l);
 	rc = ops->create(&setup, &self);

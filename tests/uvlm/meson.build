@@ -5,7 +5,7 @@ uv_deps = [lapacke_dep, m_dep]
 if openmp_dep.found()
   uv_deps += openmp_dep
 endif
-uv_lib = static_library('uv_support', uvlm_sources, files('uv_support.c', '../../plugins/dynamics/prescribed/motion.c'),
+uv_lib = static_library('uv_support', uvlm_sources, files('uv_support.c', '../../plugins/dynamics/prescribed/motion.c'), test_host_src,
   include_directories: [samara_inc, tests_inc, uvlm_inc, prescribed_inc],
   c_args: uvlm_c_args,
   dependencies: uv_deps)

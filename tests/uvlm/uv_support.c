@@ -3,7 +3,6 @@
 #include "uv_support.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,132 +11,6 @@
 #include "samara/vec3.h"
 
 const samara_plugin *samara_plugin_descriptor(void);
-
-static const samara_option *find_option(const uv_host *h, const char *key)
-{
-	for (const samara_option *o = h->options; o && o->key; o++)
-		if (!strcmp(o->key, key))
-			return o;
-	return NULL;
-}
-
-static const char *value_of(const uv_host *h, const char *key)
-{
-	for (int k = h->n_overrides - 1; k >= 0; k--)
-		if (!strcmp(h->keys[k], key))
-			return h->values[k];
-	const samara_option *o = find_option(h, key);
-	if (!o) {
-		fprintf(stderr, "uv_support: undeclared option %s\n", key);
-		return "0";
-	}
-	return o->default_value ? o->default_value : "0";
-}
-
-static void host_log(void *ctx, enum samara_log_level level, const char *fmt, ...)
-{
-	(void)ctx;
-	if (level < SAMARA_LOG_WARNING)
-		return;
-	va_list ap;
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fputc('\n', stderr);
-}
-
-static void host_error(void *ctx, const char *fmt, ...)
-{
-	uv_host *h = ctx;
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(h->last_error, sizeof(h->last_error), fmt, ap);
-	va_end(ap);
-	h->errors++;
-	printf("error reported: %s\n", h->last_error);
-}
-
-static double get_real(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	return strtod(value_of(ctx, key), NULL);
-}
-
-static long get_int(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	return strtol(value_of(ctx, key), NULL, 10);
-}
-
-static int get_bool(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	const char *v = value_of(ctx, key);
-	return !strcmp(v, "true") || !strcmp(v, "yes") || !strcmp(v, "on") || !strcmp(v, "1");
-}
-
-static int get_choice(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	uv_host *h = ctx;
-	const char *v = value_of(h, key);
-	const samara_option *o = find_option(h, key);
-	if (!o || !o->choices)
-		return 0;
-	size_t len = strlen(v);
-	int index = 0;
-	for (const char *p = o->choices; *p; index++) {
-		const char *bar = strchr(p, '|');
-		size_t n = bar ? (size_t)(bar - p) : strlen(p);
-		if (n == len && !strncmp(p, v, n))
-			return index;
-		if (!bar)
-			break;
-		p = bar + 1;
-	}
-	fprintf(stderr, "uv_support: %s is not a choice of %s\n", v, key);
-	return 0;
-}
-
-static const char *get_string(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	return value_of(ctx, key);
-}
-
-static int get_reals(void *ctx, const char *section, const char *key, double *out, int n)
-{
-	(void)section;
-	const char *p = value_of(ctx, key);
-	int k = 0;
-	while (*p && k < n) {
-		char *end;
-		double x = strtod(p, &end);
-		if (end == p)
-			break;
-		out[k++] = x;
-		p = end;
-		while (*p == ' ' || *p == ',')
-			p++;
-	}
-	return k;
-}
-
-static void get_vec3(void *ctx, const char *section, const char *key, double out[3])
-{
-	out[0] = out[1] = out[2] = 0.0;
-	get_reals(ctx, section, key, out, 3);
-}
-
-static int is_set(void *ctx, const char *section, const char *key)
-{
-	(void)section;
-	uv_host *h = ctx;
-	for (int k = 0; k < h->n_overrides; k++)
-		if (!strcmp(h->keys[k], key))
-			return 1;
-	return 0;
-}
 
 const samara_aero_ops *uv_ops(void)
 {
@@ -153,22 +26,8 @@ void uv_case_init(uv_case *c, double dt, long steps)
 	c->mass.mass = 1.0;
 	samara_mat3_identity(c->mass.inertia);
 	samara_mat3_identity(c->initial.R);
-	c->host.options = samara_plugin_descriptor()->options;
-	c->host.host = (samara_host){
-		.version = SAMARA_HOST_VERSION,
-		.size = sizeof(samara_host),
-		.ctx = &c->host,
-		.log = host_log,
-		.error = host_error,
-		.get_real = get_real,
-		.get_int = get_int,
-		.get_bool = get_bool,
-		.get_choice = get_choice,
-		.get_string = get_string,
-		.get_vec3 = get_vec3,
-		.get_reals = get_reals,
-		.is_set = is_set,
-	};
+	test_host_init(&c->host, samara_plugin_descriptor()->options);
+	c->host.log_level = SAMARA_LOG_WARNING;
 	c->setup = (samara_setup){
 		.host = &c->host.host,
 		.section = "aero.uvlm",
@@ -190,11 +49,7 @@ void uv_case_init(uv_case *c, double dt, long steps)
 
 void uv_set(uv_case *c, const char *key, const char *value)
 {
-	if (c->host.n_overrides < UV_MAX_OVERRIDES) {
-		c->host.keys[c->host.n_overrides] = key;
-		c->host.values[c->host.n_overrides] = value;
-		c->host.n_overrides++;
-	}
+	test_host_set(&c->host, key, value);
 }
 
 void uv_wind(uv_case *c, double speed, double alpha)

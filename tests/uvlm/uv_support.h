@@ -1,6 +1,6 @@
 /*
- * uv_support.h: what the uvlm tests share: a stub host whose getters return the plugin's option
- * defaults or a test's overrides, a setup for a wing in a wind, a driver that runs the aero
+ * uv_support.h: what the uvlm tests share: the stub host of test_host.h serving the plugin's
+ * options, a setup for a wing in a wind, a driver that runs the aero
  * operations through a prescribed motion exactly as the core's coupling does (start, then per step
  * advance_wake, loads, accept), and small helpers (least-squares harmonic fit, Theodorsen's function).
  */
@@ -10,19 +10,9 @@
 #include "motion.h"
 #include "samara/geometry.h"
 #include "samara/plugin.h"
+#include "test_host.h"
 #include "uvlm.h"
 
-#define UV_MAX_OVERRIDES 24
-
-typedef struct uv_host {
-	samara_host host;
-	const samara_option *options;
-	const char *keys[UV_MAX_OVERRIDES];
-	const char *values[UV_MAX_OVERRIDES];
-	int n_overrides;
-	char last_error[512];
-	int errors;
-} uv_host;
 
 typedef struct uv_case {
 	samara_mesh mesh;
@@ -31,7 +21,7 @@ typedef struct uv_case {
 	samara_constraint constraint;
 	samara_body_state initial;
 	samara_setup setup;
-	uv_host host;
+	test_host host;
 	prescribed_motion motion;  /* hold by default */
 	void *aero;
 } uv_case;
