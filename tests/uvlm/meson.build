@@ -22,6 +22,7 @@ uv_tests = {
   'uvlm_lev': 30,           # Polhamus switch, strips, leading-edge wake
   'uvlm_jais_case1': 20,    # the code-to-code benchmark's scheme, case 1
   'uvlm_tree_wake': 60,     # convection by the tree code against direct summation
+  'uvlm_tree_loads': 60,    # the wake at the control points by the tree code against direct summation
   'uvlm_pod': 20,           # a closed non-lifting surface: gauge, pressure against potential flow
 }
 foreach name, timeout : uv_tests

@@ -47,6 +47,10 @@ static const samara_option uvlm_options_table[] = {
 	{"wake_evaluator", SAMARA_OPT_CHOICE, "direct", SAMARA_UNBOUNDED, "direct|treecode|direct_single", "",
 	 "velocity at the wake nodes for convection: direct summation, the Barnes-Hut tree code (treecode.h) "
 	 "over the wake and bound segments, or direct summation in single precision (direct_single.h)", 0},
+	{"loads_evaluator", SAMARA_OPT_CHOICE, "direct", SAMARA_UNBOUNDED, "direct|treecode", "",
+	 "velocity of the wake at the control points (the right-hand side and the loads, every coupling "
+	 "iteration): direct summation, or the tree code over the wake rows that the iterations do not move, "
+	 "built once per step, plus the newest rows summed directly", 0},
 	{"tree_theta", SAMARA_OPT_REAL, "0.5", 0.0, 0.99, NULL, "1",
 	 "tree code opening angle (0 sums everything directly)", 0},
 	{"tree_order", SAMARA_OPT_INT, "3", 0.0, 3.0, NULL, "1", "tree code expansion order", 0},
@@ -93,6 +97,7 @@ static void read_options(const samara_setup *setup, uvlm_options *o)
 	o->convection = (enum uvlm_convection)h->get_choice(h->ctx, sec, "wake_convection");
 	int evaluator = h->get_choice(h->ctx, sec, "wake_evaluator");
 	o->treecode = evaluator == 1;
+	o->loads_treecode = h->get_choice(h->ctx, sec, "loads_evaluator") == 1;
 	o->single_precision = evaluator == 2;
 	o->tree_theta = h->get_real(h->ctx, sec, "tree_theta");
 	o->tree_order = (int)h->get_int(h->ctx, sec, "tree_order");
@@ -118,6 +123,9 @@ static void uvlm_destroy(void *p)
 	uvlm_segments_free(&u->bound_segs);
 	uvlm_segments_free(&u->wake_segs);
 	uvlm_tree_free(&u->tree);
+	uvlm_tree_free(&u->loads_tree);
+	uvlm_segments_free(&u->settled_segs);
+	uvlm_segments_free(&u->moving_segs);
 	void *arrays[] = {u->lu, u->ipiv, u->gauge, u->bound_core, u->gamma, u->gamma_prev, u->gamma_prev2, u->dgdt, u->dp,
 			  u->dp_conv, u->dp_unst, u->wake_gamma, u->x_cp, u->n_cp, u->v_body, u->v_wake,
 			  u->v_bound, u->q, u->tc, u->ts, u->a1, u->a2, u->surface_start, u->s_span, u->s_radius,
@@ -485,6 +493,50 @@ static void set_newest_rings(uvlm *u)
 	}
 }
 
+/* The tree code's parameters from the options. */
+static void tree_params(const uvlm *u, uvlm_tree_params *p)
+{
+	uvlm_tree_params_default(p, u->opt.kernel);
+	p->theta = u->opt.tree_theta;
+	p->order = u->opt.tree_order;
+}
+
+/*
+ * loads_evaluator = treecode: v_wake at the control points x_cp. The settled segments do not change
+ * during a step's coupling iterations, so their tree is built at the first loads of the step; the
+ * moving ones (rows 0 and 1, placed at the trial state) are summed directly every time.
+ */
+static int wake_at_control_points_tree(uvlm *u)
+{
+	char msg[MSG_SIZE] = "";
+	int rc = SAMARA_OK;
+	if (!u->loads_tree_valid) {
+		uvlm_segments_clear(&u->settled_segs);
+		for (int k = 0; k < u->n_sheets && !rc; k++)
+			if (uvlm_sheet_segments_part(&u->sheet[k], &u->opt.core, u->opt.implicit_kutta, UVLM_SEGS_SETTLED,
+						     &u->settled_segs))
+				rc = SAMARA_ERR_NOMEM;
+		uvlm_tree_params p;
+		tree_params(u, &p);
+		if (!rc)
+			rc = uvlm_tree_build(&u->settled_segs, &p, &u->loads_tree, msg, sizeof(msg));
+		if (!rc)
+			u->loads_tree_valid = 1;
+	}
+	uvlm_segments_clear(&u->moving_segs);
+	for (int k = 0; k < u->n_sheets && !rc; k++)
+		if (uvlm_sheet_segments_part(&u->sheet[k], &u->opt.core, u->opt.implicit_kutta, UVLM_SEGS_MOVING,
+					     &u->moving_segs))
+			rc = SAMARA_ERR_NOMEM;
+	if (!rc)
+		rc = uvlm_tree_induce(u->loads_tree, (size_t)u->n, u->x_cp, u->v_wake, NULL, msg, sizeof(msg));
+	if (!rc)
+		uvlm_direct_induce(&u->moving_segs, u->opt.kernel, (size_t)u->n, u->x_cp, u->v_wake);
+	if (rc)
+		SAMARA_ERROR(u->host, "uvlm: tree code at the control points: %s", msg[0] ? msg : "out of memory");
+	return rc;
+}
+
 static int compute_loads(uvlm *u, const samara_body_state *s, int dgdt_mode, samara_loads *loads)
 {
 	const uvlm_lattice *l = &u->lat;
@@ -499,7 +551,13 @@ static int compute_loads(uvlm *u, const samara_body_state *s, int dgdt_mode, sam
 		return SAMARA_ERR_NOMEM;
 	control_points(u, s);
 	memset(u->v_wake, 0, 3 * (size_t)n * sizeof(double));
-	uvlm_direct_induce(&u->wake_segs, u->opt.kernel, (size_t)n, u->x_cp, u->v_wake);
+	if (u->opt.loads_treecode) {
+		int rc = wake_at_control_points_tree(u);
+		if (rc)
+			return rc;
+	} else {
+		uvlm_direct_induce(&u->wake_segs, u->opt.kernel, (size_t)n, u->x_cp, u->v_wake);
+	}
 	for (int p = 0; p < n; p++) {
 		double v[3];
 		samara_vec3_sub(u->wind, u->v_body + 3 * p, v);
@@ -617,9 +675,7 @@ static int convect_tree(uvlm *u, size_t total, const double *xyz, double *vel)
 {
 	char msg[MSG_SIZE] = "";
 	uvlm_tree_params p;
-	uvlm_tree_params_default(&p, u->opt.kernel);
-	p.theta = u->opt.tree_theta;
-	p.order = u->opt.tree_order;
+	tree_params(u, &p);
 	const uvlm_segments *sets[2] = {&u->wake_segs, &u->bound_segs};
 	int rc = uvlm_tree_build_sets(sets, 2, &p, &u->tree, msg, sizeof(msg));
 	if (!rc)
@@ -726,6 +782,7 @@ static int uvlm_advance_wake(void *self, const samara_body_state *s_n, double dt
 			return SAMARA_ERR_NOMEM;
 		uvlm_sheet_truncate(sh, u->opt.wake_max_rows, u->opt.wake_max_age);
 	}
+	u->loads_tree_valid = 0;
 	u->step++;
 	return SAMARA_OK;
 }
@@ -902,6 +959,7 @@ static int uvlm_restore(void *self, const samara_blob *in)
 	u->n_history = (long)hist;
 	u->started = started;
 	u->step = step;
+	u->loads_tree_valid = 0;
 	for (int k = 0; k < u->n_sheets; k++) {
 		uvlm_sheet *sh = &u->sheet[k];
 		int32_t dims[3];

@@ -35,6 +35,7 @@ typedef struct uvlm_options {
 	double first_row;
 	enum uvlm_convection convection;
 	int treecode;                  /* wake_evaluator = treecode */
+	int loads_treecode;            /* loads_evaluator = treecode */
 	int single_precision;          /* wake_evaluator = direct_single */
 	double tree_theta;
 	int tree_order;
@@ -72,6 +73,11 @@ typedef struct uvlm {
 	double *x_cp, *n_cp, *v_body, *v_wake, *v_bound, *q, *tc, *ts, *a1, *a2; /* 3 n, inertial */
 	uvlm_segments bound_segs, wake_segs;
 	struct uvlm_tree *tree;      /* wake_evaluator = treecode: rebuilt every step, storage reused */
+	/* loads_evaluator = treecode: the wake's velocity at the control points is the tree over the
+	 * settled segments (wake.h), built once per step, plus the moving ones summed directly */
+	struct uvlm_tree *loads_tree;
+	int loads_tree_valid;        /* 0 after the wake moved (advance_wake, restore) */
+	uvlm_segments settled_segs, moving_segs;
 	size_t *surface_start;
 	samara_body_state last;      /* state of the last loads call */
 	double body_size;            /* farthest lattice node from the centre of mass, m */

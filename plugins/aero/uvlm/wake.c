@@ -145,9 +145,19 @@ static double segment_core(const uvlm_core_params *core, const double *a, const 
 int uvlm_sheet_segments(const uvlm_sheet *sh, const uvlm_core_params *core, int newest_unknown,
 			uvlm_segments *segs)
 {
+	return uvlm_sheet_segments_part(sh, core, newest_unknown, UVLM_SEGS_ALL, segs);
+}
+
+int uvlm_sheet_segments_part(const uvlm_sheet *sh, const uvlm_core_params *core, int newest_unknown,
+			     enum uvlm_segs_part part, uvlm_segments *segs)
+{
 	int nc = sh->n_cols;
 	int split_leg_row = newest_unknown && sh->fresh ? 1 : -1;
-	for (int r = 0; r < sh->n_rows; r++) {
+	/* by the row r of their first node: the streamwise leg from row r touches row 1 for r <= 1, and
+	 * so does the spanwise leg on row r */
+	int r_begin = part == UVLM_SEGS_SETTLED ? 2 : 0;
+	int r_end = part == UVLM_SEGS_MOVING ? (sh->n_rows < 2 ? sh->n_rows : 2) : sh->n_rows;
+	for (int r = r_begin; r < r_end; r++) {
 		for (int e = 0; e < nc; e++) {
 			const double *p = sh->xyz + 3 * (r * nc + e);
 			/* streamwise leg (r, e) -> (r + 1, e) */

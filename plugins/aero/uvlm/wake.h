@@ -83,6 +83,17 @@ void uvlm_sheet_truncate(uvlm_sheet *sh, int max_rows, double max_age);
 int uvlm_sheet_segments(const uvlm_sheet *sh, const uvlm_core_params *core, int newest_unknown,
 			uvlm_segments *segs);
 
+/*
+ * The segments of uvlm_sheet_segments split by whether a coupling iteration can change them:
+ * UVLM_SEGS_MOVING, those touching rows 0 and 1 (they follow the trial body while the sheet is
+ * fresh, and carry the newest ring's circulation), and UVLM_SEGS_SETTLED, those with both nodes in
+ * rows >= 2 (fixed between one advance of the wake and the next: their nodes are convected and their
+ * circulations are those of rings >= 1). MOVING and SETTLED together are UVLM_SEGS_ALL.
+ */
+enum uvlm_segs_part { UVLM_SEGS_ALL = 0, UVLM_SEGS_MOVING = 1, UVLM_SEGS_SETTLED = 2 };
+int uvlm_sheet_segments_part(const uvlm_sheet *sh, const uvlm_core_params *core, int newest_unknown,
+			     enum uvlm_segs_part part, uvlm_segments *segs);
+
 /* Core radius of ring (r, e) for writers: the mean initial radius of its legs grown with the ring's
  * age and circulation. */
 double uvlm_sheet_ring_core(const uvlm_sheet *sh, const uvlm_core_params *core, int r, int e);
