@@ -2,7 +2,8 @@
  * coupling plugin "loose": one pass per step. Convect the wake, predict the body with the loads of
  * the last step, compute the loads at the prediction, correct the body once with them, and take the
  * loads at the corrected state as the step's loads. Cheap, and stable only when the body is heavy
- * against the air it moves (docs/numerics-notes: a samara is not; use "strong" for it).
+ * against the air it moves (its added mass small against its own mass: for the reference samara it
+ * is about 5 %, and the loose run is stable; docs/results.md).
  */
 #include <stdlib.h>
 
