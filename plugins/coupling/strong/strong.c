@@ -6,8 +6,9 @@
  *      (none, constant, Aitken or interface quasi-Newton, relaxation.h); dynamics solves the step
  *      with them; until the change in the loads and in the state falls below the tolerance;
  *   4. aero computes the final loads at the converged state; both accept the step.
- * A samara is light against the air it moves: its aerodynamic added mass is of the order of its own
- * mass, and the unrelaxed iteration (like one loose pass) can diverge; Aitken's factor adapts to it.
+ * A body light against the air it moves (an added mass of the order of its own mass) makes the
+ * unrelaxed iteration, like one loose pass, diverge; the relaxations adapt to it. (The reference
+ * samara is not such a body: its blade's added mass is about 5 % of its mass, docs/results.md 2.5.)
  *
  * Convergence is measured on scaled quantities: forces by the weight m g, moments by m g L, velocities
  * by sqrt(g L) and angular velocities by sqrt(g / L), with L the body's size (the farthest mesh node from
