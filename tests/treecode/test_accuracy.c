@@ -36,24 +36,20 @@
 #include "treecode.h"
 #include "treecode/helix_wake.h"
 
+/* velocity_errors (helix_wake.h) plus the worst target's error against the RMS reference speed */
 static void errors(size_t n, const double *v, const double *ref, double *e_max, double *e_rms, double *e_peak)
 {
-	double num = 0.0, den = 0.0, mx = 0.0, peak = 0.0;
+	velocity_errors(n, v, ref, e_max, e_rms);
+	double peak = 0.0, den = 0.0;
 	for (size_t t = 0; t < n; t++) {
-		double d2 = 0.0, r2 = 0.0;
+		double d2 = 0.0;
 		for (int c = 0; c < 3; c++) {
 			double d = v[3 * t + c] - ref[3 * t + c];
 			d2 += d * d;
-			r2 += ref[3 * t + c] * ref[3 * t + c];
+			den += ref[3 * t + c] * ref[3 * t + c];
 		}
-		num += d2;
-		den += r2;
-		if (r2 > 0.0)
-			mx = fmax(mx, sqrt(d2 / r2));
 		peak = fmax(peak, d2);
 	}
-	*e_max = mx;
-	*e_rms = sqrt(num / den);
 	*e_peak = sqrt(peak / (den / (double)n));
 }
 

@@ -547,7 +547,9 @@ static int compute_loads(uvlm *u, const samara_body_state *s, int dgdt_mode, sam
 		if (u->opt.implicit_kutta && sh->fresh)
 			memset(sh->gamma, 0, (size_t)(sh->n_cols - 1) * sizeof(double));
 	}
-	if (build_wake_segments(u))
+	/* the whole wake's segments: for the direct sum at the control points, and for the strips'
+	 * Kutta-Joukowski suction (induced_at); the tree path builds its own parts */
+	if ((!u->opt.loads_treecode || u->opt.suction_kj) && build_wake_segments(u))
 		return SAMARA_ERR_NOMEM;
 	control_points(u, s);
 	memset(u->v_wake, 0, 3 * (size_t)n * sizeof(double));
